@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import re
 from functools import cache
+from typing import Optional
 
 import jinja2
 
-from mechrecon.resources import templates_dir
+from mechrecon.resources import cache_dir, private_folders, templates_dir
 
 ENGINE_FOLDERS = ("singular", "macaulay2")
 
@@ -25,9 +26,21 @@ ENGINE_FOLDERS = ("singular", "macaulay2")
 VERSION_LINE = re.compile(r"^(//|--) mechrecon \S+: ")
 
 
+def _primes_to(limit: int) -> list[int]:
+    sieve = bytearray([1]) * (limit + 1)
+    sieve[:2] = b"\0\0"
+    for p in range(2, int(limit**0.5) + 1):
+        if sieve[p]:
+            sieve[p * p :: p] = bytearray(len(range(p * p, limit + 1, p)))
+    return [p for p in range(limit + 1) if sieve[p]]
+
+
+_SMALL_PRIMES = _primes_to(3163)  # trial divisors for numbers below 10^7
+
+
 def _prime_after(n: int) -> int:
     n += 1
-    while any(n % p == 0 for p in range(2, int(n**0.5) + 1)):
+    while any(n % p == 0 for p in _SMALL_PRIMES if p * p <= n):
         n += 1
     return n
 
@@ -37,6 +50,34 @@ def _prime_after(n: int) -> int:
 # different monomials take different values; large and scattered (a multiplicative hash of k), so
 # that small polynomials (u2+1, u3-1) do not share a value and swap unnoticed.
 CHECK_POINT = tuple(_prime_after(10**6 + (k * 2654435761) % (9 * 10**6)) for k in range(1, 81))
+
+
+class _CompiledTemplates(jinja2.FileSystemBytecodeCache):
+    """The templates compiled to Python code, kept between runs as Python keeps its .pyc files:
+    compiling them is a noticeable part of a small analysis. Jinja uses an entry only when its
+    template's source checksum, Jinja's and Python's versions match. An entry that cannot be read
+    or written is compiled afresh, never a failure."""
+
+    def load_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
+        try:
+            super().load_bytecode(bucket)
+        except Exception:  # noqa: BLE001 - unreadable, cut short, not a pickle: compile afresh
+            bucket.reset()
+
+    def dump_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
+        try:
+            super().dump_bytecode(bucket)
+        except OSError:
+            pass
+
+
+def _compiled_templates() -> Optional[_CompiledTemplates]:
+    folder = cache_dir() / "templates"
+    try:
+        private_folders(folder)
+    except OSError:
+        return None
+    return _CompiledTemplates(str(folder))
 
 
 @cache
@@ -50,6 +91,7 @@ def environment(folder: str) -> jinja2.Environment:
         undefined=jinja2.StrictUndefined,
         autoescape=False,
         keep_trailing_newline=True,
+        bytecode_cache=_compiled_templates(),
     )
     env.globals["check_point"] = CHECK_POINT
     return env

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import shutil
 import sys
 from pathlib import Path
@@ -21,14 +20,10 @@ from typing import Optional
 
 from mechrecon import __version__
 from mechrecon.files import write_atomically
+from mechrecon.resources import cache_dir, private_folders
 
 # Bumped whenever what an entry holds changes, so that older entries are never misread.
 FORMAT = 3
-
-
-def cache_dir() -> Path:
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "mechrecon"
 
 
 def cache_key(script: str, engine_version: str) -> str:
@@ -135,7 +130,7 @@ def _write(path: Path, data: bytes) -> None:
     if _UNWRITABLE:
         return
     try:
-        _private_folders(path.parent)
+        private_folders(path.parent)
         write_atomically(path, data)  # concurrent runs never see half an entry
     except OSError as error:  # a cache that cannot be written is no reason to fail an analysis
         _UNWRITABLE.append(error)
@@ -144,18 +139,6 @@ def _write(path: Path, data: bytes) -> None:
             f"mechrecon: warning: cannot write the cache in {cache_dir()} ({reason}); "
             "going on without caching\n"
         )
-
-
-def _private_folders(folder: Path) -> None:
-    """Make `folder` and the cache folders above it that are missing, each for its owner alone."""
-    root = cache_dir()
-    root.parent.mkdir(parents=True, exist_ok=True)  # $XDG_CACHE_HOME itself is the user's
-    current = root
-    for part in ("",) + folder.relative_to(root).parts:
-        current = current / part if part else root
-        if not current.is_dir():
-            current.mkdir(mode=0o700, exist_ok=True)
-            os.chmod(current, 0o700)  # mkdir's mode is narrowed by the umask; be exact
 
 
 def info() -> dict:
