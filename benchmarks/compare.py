@@ -3,7 +3,8 @@
 Both commits are checked out into temporary git worktrees (removed afterwards) and run by the same
 Python, each with its own tree first on PYTHONPATH (checked: the import path of `mechrecon` is printed
 once per side). The runs alternate old, new, old, new ... so that a change in the machine's load hits
-both sides; every run has the cache off and a private XDG_CACHE_HOME. Cases: the 7R, the split-link 8R
+both sides; every run has the cache off, each side a private XDG_CACHE_HOME of its own (compiled
+templates stay warm in it, as on a user's machine). Cases: the 7R, the split-link 8R
 (`--8r`, it is the slowest case by far) and the library (every mechanisms/*.yaml but the 8R, one run
 per file, summed per round into one "library" case). From each run it keeps the wall time, the CPU
 time (shown, never deciding) and the per-stage `timings` of the JSON output; a stage is compared where
@@ -305,6 +306,9 @@ class Tree:
     commit: str
     path: Path
     temporary: bool  # a worktree made here (removed afterwards), not a directory the user gave
+    # this side's XDG_CACHE_HOME for the whole comparison: results are never cached (--no-cache),
+    # while compiled templates stay warm from run to run, as on a user's machine
+    cache: Path
 
 
 def git(*argv: str, cwd: Path = ROOT) -> str:
@@ -323,11 +327,12 @@ def checkout(side: str, rev: str, folder: Path) -> Tree:
             git("rev-parse", "--short", "HEAD", cwd=path) + " + work tree",
             path,
             temporary=False,
+            cache=folder / f"cache-{side}",
         )
     commit = git("rev-parse", "--verify", f"{rev}^{{commit}}")
     path = folder / side
     git("worktree", "add", "--detach", "--quiet", str(path), commit)
-    return Tree(side, rev, commit[:10], path, temporary=True)
+    return Tree(side, rev, commit[:10], path, temporary=True, cache=folder / f"cache-{side}")
 
 
 def remove(tree: Tree) -> None:
@@ -378,28 +383,28 @@ def run_once(python: str, tree: Tree, file: str, cap: float) -> Optional[Sample]
         "json",
         "-q",
     ]
-    with tempfile.TemporaryDirectory(prefix="mechrecon-compare-cache-") as cache:
-        before = children_cpu()
-        start = time.monotonic()
-        proc = subprocess.Popen(
-            argv,
-            cwd=tree.path,
-            env=environment(tree, cache),
-            stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
-            stdin=subprocess.DEVNULL,
-            text=True,
-            start_new_session=True,
-        )
-        try:
-            out, err = proc.communicate(timeout=cap)
-        except subprocess.TimeoutExpired:
-            out, err = None, f"stopped after {cap:g} s (--cap)"
-        finally:
-            if proc.poll() is None:
-                stop(proc)
-        wall = time.monotonic() - start
-        cpu = children_cpu() - before
+    cache = str(tree.cache)
+    before = children_cpu()
+    start = time.monotonic()
+    proc = subprocess.Popen(
+        argv,
+        cwd=tree.path,
+        env=environment(tree, cache),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        stdin=subprocess.DEVNULL,
+        text=True,
+        start_new_session=True,
+    )
+    try:
+        out, err = proc.communicate(timeout=cap)
+    except subprocess.TimeoutExpired:
+        out, err = None, f"stopped after {cap:g} s (--cap)"
+    finally:
+        if proc.poll() is None:
+            stop(proc)
+    wall = time.monotonic() - start
+    cpu = children_cpu() - before
     try:
         # exit 1: an expect check failed, the timings are still valid
         document = json.loads(out) if out is not None and proc.returncode in (0, 1) else None
