@@ -355,6 +355,29 @@ TRIED = """## What was tried (Singular CPU seconds on the 7R unless stated)
   back to the joints: saturating by the z's, then eliminating them, did not finish the 6A surface
   (degree 8 in z, 40 in u) in 75 s; eliminating z with t * prod z = 1 took 327 s; substituting the
   z's that a chain of joints gives as a monomial in the u's first (four here), 60 s.
+- Start-up of a small analysis (planar 4R, 2-core machine, 2026-12-25): 1.25 s wall, of which
+  0.75 s pass before the first engine run. `python -c pass` 0.02 s; `import sympy` 0.33 s alone
+  (about Macaulay2's whole run on a four-bar; python-flint 0.9.0, on PyPI, imports in 0.07 s, but
+  35 modules use sympy: a port, not built); a Singular process 0.01 s bare, 0.02 s with the
+  libraries, so the five runs of a four-bar cost 0.1 s in starts. Compiling the engine templates
+  took about 0.07 s a process: **they are kept compiled** between runs (Jinja's bytecode cache in
+  $XDG_CACHE_HOME/mechrecon/templates, checked against each template's source): planar 4R 1.25 s
+  to 1.13 s, Bennett 1.25 s to 1.11 s (medians of 7, alternating).
+- The absolute-primality certificate tries one projection per Singular run (2 s each, so that a
+  dear one is cut and the next tried): 17 runs of 0.047 s on the 7R's three modes, 0.8 s. One
+  script for all would save the starts (about 0.35 s) but loses the cut per projection unless a
+  timed-out run hands back what it printed: not built. Evaluating the DH constants once in the
+  closure check (sympy's evalf): 0.054 s to 0.049 s for 16 closures, not adopted.
+- Circuits of a 2-DOF mode by a roadmap (issue 15; Sarrus 7R mode, real form with 27 generators in 7
+  free variables after elimpart): the polar curve of two linear functions needs the maximal minors
+  of the Jacobian (random row combinations) with both gradients: the 4-minors alone took 109 s, the
+  5-minors stopped Singular. With 5 generators whose Jacobian has full rank on the mode (a local
+  complete intersection, one 7x7 determinant of degree 7): the polar curve's basis 14 s, but the
+  other components of those 5 meet the mode along a curve (the singular-point candidates are
+  1-dimensional, 20 s) and the critical points of f on the polar curve did not finish. In the u's,
+  the mode is birational onto a hypersurface h(u1, u4, u5) of degree 11 (the primality certificate
+  finds it): its polar curve (one 3x3 determinant of degree 19) is a curve of degree 123 in 1.3 s;
+  the critical points of f on it (a determinant of degree 34) stopped Singular. Not built.
 """
 
 
