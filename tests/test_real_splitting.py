@@ -124,6 +124,34 @@ def _singular(script: str, name: str, budget: float = 600.0) -> str:
         raise EngineTimeout(f"Singular timed out after {budget:g} s") from error
 
 
+@replayed
+def test_a_root_of_a_univariate_generator_goes_straight_to_the_absolute_primes(monkeypatch):
+    # the folded modes hold u5^2 + u5 + 1 and u3^2 + u3 + 1: no birational projection can certify
+    # them, so none is tried (each try may cost its whole time limit) and absPrimdecGTZ decides
+    tried = []
+    original = projection_certificate.absolutely_prime_by_projection
+
+    def spy(system, mode, run):
+        tried.append(list(mode.generators))
+        return original(system, mode, run)
+
+    monkeypatch.setattr(real_splitting, "absolutely_prime_by_projection", spy)
+    analysis = analyze(load_mechanism(MECHANISMS / "sarrus-6r-equal-limbs.yaml"), QUICK)
+    assert [(s.conjugates, s.real) for s in analysis.real_splits] == [(2, 2), (2, 2), (1, 1)]
+    assert tried == [list(analysis.modes[2].generators)]
+    system = analysis.system
+    assert real_splitting._root_of_a_univariate(system, analysis.modes[0]) == "u5^2+u5+1"
+    assert real_splitting._root_of_a_univariate(system, analysis.modes[2]) is None
+    # a square root of 2 splits; u1^2 - 1 = (u1 - 1)(u1 + 1) does not count, nor a linear one
+    for generators, expected in (
+        (("u1^2-2", "u2-1"), "u1^2-2"),
+        (("u1^2-1", "u2-1"), None),
+        (("u1-3", "u2^2+u3"), None),
+    ):
+        mode = SimpleNamespace(generators=generators)
+        assert real_splitting._root_of_a_univariate(system, mode) == expected
+
+
 # --- the birational projection's certificate (interpret/projection_certificate.py) ---------------------
 
 

@@ -6,7 +6,9 @@ number field Q(b) (the Sarrus linkage with equal limbs has a mode with theta4 = 
 points is a motion mode of its own (the same criterion as for the modes themselves).
 
 Method, exact. A prime over Q with a smooth point over Q is absolutely prime: the points with every
-u_j = +-1 are tried first (most modes have one). Otherwise primdec.lib's absPrimdecGTZ gives the
+u_j = +-1 are tried first (most modes have one), then a birational projection
+(interpret.projection_certificate), unless a generator in one variable, irreducible of degree 2 or
+more, shows the mode splits. Otherwise primdec.lib's absPrimdecGTZ gives the
 mode's absolute primes (an ideal in the variables and b, b's minimal polynomial m among its
 generators, and the number of conjugates). For each root beta of m (in radicals: sympy.roots), the
 conjugate is that ideal at b = beta, over the field Q(beta) (real) or Q(Re beta, Im beta, I)
@@ -65,6 +67,25 @@ def absolute_script(system, modes) -> str:
     return _modes_script("absolute", "absolute primes of the motion modes", system, modes)
 
 
+def _root_of_a_univariate(system, mode) -> Optional[str]:
+    """A generator of the mode in one variable, irreducible over Q of degree 2 or more, when there
+    is one: then the mode is not absolutely prime. Each of its components over C lies in a
+    hyperplane v = beta, beta a root of that generator; the Galois group permutes the components
+    transitively and moves beta, so there are at least two. No certificate of primality is then
+    sought (it cannot exist), only the absolute primes."""
+    if not system.field.is_rational:
+        return None
+    table = symbols_for(list(system.variable_names))
+    for text in mode.generators:
+        expression = to_sympy(text, table)
+        if len(expression.free_symbols) != 1:
+            continue
+        polynomial = sympy.Poly(expression, *expression.free_symbols, domain=sympy.QQ)
+        if polynomial.degree() >= 2 and polynomial.is_irreducible:
+            return text
+    return None
+
+
 def _linear(system, mode) -> bool:
     """Whether every generator of the mode has degree 1 in the variables."""
     table = symbols_for(list(system.variable_names))
@@ -110,9 +131,10 @@ def real_split(system, mode, run: Callable[..., str]) -> RealSplit:
     if smooth_sign_point(mode, system):
         # a variety irreducible over the field with a smooth point over it is irreducible over C
         return RealSplit(1, 1, None, "absolutely prime: a smooth point with every u_j = +-1")
-    certificate = absolutely_prime_by_projection(system, mode, run)
-    if certificate is not None:
-        return RealSplit(1, 1, None, certificate)
+    if _root_of_a_univariate(system, mode) is None:
+        certificate = absolutely_prime_by_projection(system, mode, run)
+        if certificate is not None:
+            return RealSplit(1, 1, None, certificate)
     if not system.field.is_rational:
         if not system.field.has_real_form:
             return RealSplit(None, None, None, "the field has no real form")
