@@ -378,6 +378,15 @@ TRIED = """## What was tried (Singular CPU seconds on the 7R unless stated)
   the mode is birational onto a hypersurface h(u1, u4, u5) of degree 11 (the primality certificate
   finds it): its polar curve (one 3x3 determinant of degree 19) is a curve of degree 123 in 1.3 s;
   the critical points of f on it (a determinant of degree 34) stopped Singular. Not built.
+- Real splitting of the folded modes of the Sarrus 6R with equal limbs (theta = +-120 degrees): the
+  projection certificate cannot exist there, and its tries cost 6 s a mode (three cut at 2 s), where
+  absPrimdecGTZ answers in 0.05 s. **A generator in one variable, irreducible of degree 2 or more,
+  proves the mode splits** and skips the tries: 15.6 s to 2.9 s for the whole analysis.
+- Circuits' critical points: the trihedral Bricard and the Sarrus 6R spend TORUS_ATTEMPT (8 s) on
+  the complex curve before the real curve answers in 0.35 s and 4.4 s; the symmetric Bricards need
+  the complex curve (their real one does not finish in 20 s). Starting the real curve when the
+  complex one has not answered after a delay, and taking the first answer, would save about 11 s
+  of the library's 116 s; not built (the winner would decide the reported samples and method).
 """
 
 
