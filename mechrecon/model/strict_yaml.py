@@ -36,7 +36,7 @@ class _StrictLoader(yaml.SafeLoader):
         super().__init__(stream)
         self._depth = 0
 
-    def compose_node(self, parent: yaml.Node | None, index: int) -> yaml.Node | None:
+    def compose_node(self, parent: yaml.Node | None, index: yaml.Node | int | None) -> yaml.Node:
         # Aliases are refused outright: they are never needed here, and
         # refusing them makes "billion laughs" expansion bombs impossible.
         if self.check_event(yaml.AliasEvent):
