@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import argparse
 import os
+import subprocess
+import sys
 import tempfile
 from pathlib import Path
 from typing import Callable
@@ -14,7 +16,14 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def environment() -> dict:
-    """The environment of the timed commands: a private, empty cache folder, this tree's mechrecon."""
+    """The environment of the timed commands: a private, empty cache folder, this tree's mechrecon,
+    compiled to bytecode first as an installed package is (pip compiles it), so that no run pays
+    for compiling where PYTHONDONTWRITEBYTECODE is set."""
+    subprocess.run(
+        [sys.executable, "-m", "compileall", "-q", str(ROOT / "mechrecon")],
+        check=False,
+        capture_output=True,
+    )
     return dict(
         os.environ,
         XDG_CACHE_HOME=tempfile.mkdtemp(prefix="mechrecon-bench-cache-"),
