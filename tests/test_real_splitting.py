@@ -1,6 +1,7 @@
 """Modes over the reals (mechrecon.interpret.real_splitting): a prime over Q that is two
 conjugate components over C, each with real points, is two motion modes."""
 
+import dataclasses
 import subprocess
 from pathlib import Path
 from types import SimpleNamespace
@@ -136,7 +137,8 @@ def test_a_root_of_a_univariate_generator_goes_straight_to_the_absolute_primes(m
         return original(system, mode, run)
 
     monkeypatch.setattr(real_splitting, "absolutely_prime_by_projection", spy)
-    analysis = analyze(load_mechanism(MECHANISMS / "sarrus-6r-equal-limbs.yaml"), QUICK)
+    fresh = dataclasses.replace(QUICK, use_cache=False)  # an earlier test's analysis is cached
+    analysis = analyze(load_mechanism(MECHANISMS / "sarrus-6r-equal-limbs.yaml"), fresh)
     assert [(s.conjugates, s.real) for s in analysis.real_splits] == [(2, 2), (2, 2), (1, 1)]
     assert tried == [list(analysis.modes[2].generators)]
     system = analysis.system
