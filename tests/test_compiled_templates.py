@@ -15,8 +15,6 @@ from mechrecon.model.mechanism import load_mechanism
 from mechrecon.pipeline.analysis import computation_system
 from mechrecon.views.equations import to_singular
 
-TEMPLATE = "decompose.sing.j2"  # the largest, with includes
-
 
 def _fresh_environment():
     """The environment as a new process builds it (the module keeps one per folder)."""
