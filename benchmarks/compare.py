@@ -40,6 +40,10 @@ from pathlib import Path
 from typing import Optional
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # benchmarks/*.py
+
+from sections import compile_package  # noqa: E402
+
 SEVEN_R = "mechanisms/kong2017-7r.yaml"
 EIGHT_R = "mechanisms/kong2017-8r-split-link.yaml"
 LIBRARY = "library"
@@ -528,12 +532,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                 where = imported_from(args.python, tree)
                 print(f"{tree.side}: {tree.rev} = {tree.commit}, imports {where}", file=sys.stderr)
                 sides.append(f"- {tree.side}: `{tree.rev}` = {tree.commit}, imports `{where}`")
-                # compile once, so that no side's first run pays for writing its bytecode
-                subprocess.run(
-                    [args.python, "-m", "compileall", "-q", str(tree.path / "mechrecon")],
-                    check=False,
-                    capture_output=True,
-                )
+                compile_package(args.python, tree.path)
             library, one_sided = (
                 ([], []) if args.library == [] else library_files(pair, args.library or ())
             )

@@ -15,15 +15,21 @@ from typing import Callable
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def environment() -> dict:
-    """The environment of the timed commands: a private, empty cache folder, this tree's mechrecon,
-    compiled to bytecode first as an installed package is (pip compiles it), so that no run pays
-    for compiling where PYTHONDONTWRITEBYTECODE is set."""
+def compile_package(python: str, tree: Path) -> None:
+    """The tree's mechrecon compiled to bytecode, as an installed package is (pip compiles it): no
+    timed run then pays for compiling it, nor for writing the bytecode, and where
+    PYTHONDONTWRITEBYTECODE is set every run would compile it again."""
     subprocess.run(
-        [sys.executable, "-m", "compileall", "-q", str(ROOT / "mechrecon")],
+        [python, "-m", "compileall", "-q", str(tree / "mechrecon")],
         check=False,
         capture_output=True,
     )
+
+
+def environment() -> dict:
+    """The environment of the timed commands: a private, empty cache folder, this tree's mechrecon,
+    compiled first (compile_package)."""
+    compile_package(sys.executable, ROOT)
     return dict(
         os.environ,
         XDG_CACHE_HOME=tempfile.mkdtemp(prefix="mechrecon-bench-cache-"),
