@@ -29,6 +29,7 @@ from multiloop import multiloop_section  # noqa: E402
 from sections import environment  # noqa: E402
 from startup import startup_section  # noqa: E402
 from sweep import sweep_section  # noqa: E402
+from targets import targets_section  # noqa: E402
 
 from mechrecon import __version__  # noqa: E402
 from mechrecon.algebra.loop import loop_system  # noqa: E402
@@ -39,9 +40,11 @@ TEMPLATES = Path(__file__).resolve().parent / "templates"
 
 
 def timed(argv, timeout, cwd=None, env=None):
-    """(wall seconds, peak RSS in MiB, returncode, stdout) of one child process; wall None on timeout.
+    """(wall seconds, peak RSS in MiB, returncode, stdout, CPU seconds) of one child process; wall
+    None on timeout.
 
-    wait4 gives the child's own resource use, which includes the descendants it waited for (Singular)."""
+    wait4 gives the child's own resource use, which includes the descendants it waited for (Singular):
+    the CPU seconds are the user and system time of the child and of the engine runs it waited for."""
     import threading
 
     start = time.monotonic()
@@ -76,8 +79,8 @@ def timed(argv, timeout, cwd=None, env=None):
     proc.returncode = os.waitstatus_to_exitcode(status)
     wall = time.monotonic() - start
     if stopped:  # however it exited once told to stop (Singular exits 0 on SIGTERM)
-        return None, None, None, ""
-    return wall, usage.ru_maxrss / 1024, proc.returncode, out
+        return None, None, None, "", None
+    return wall, usage.ru_maxrss / 1024, proc.returncode, out, usage.ru_utime + usage.ru_stime
 
 
 def summary(values):
@@ -89,11 +92,11 @@ def summary(values):
 
 def mechrecon_run(path, repeat, env, cap=1800.0, extra=()):
     """Wall times, peak memories (MiB, the process and the Singular runs it waited for), the JSON
-    timings of each run, and the last JSON report (None when it did not finish within `cap`);
-    `extra` are more options of `analyze`."""
+    timings of each run (with the run's CPU seconds as "process_cpu", see `timed`), and the last JSON report
+    (None when it did not finish within `cap`); `extra` are more options of `analyze`."""
     walls, peaks, stages, report = [], [], [], None
     for _ in range(repeat):
-        wall, peak, code, out = timed(
+        wall, peak, code, out, cpu = timed(
             [
                 sys.executable,
                 "-m",
@@ -118,6 +121,7 @@ def mechrecon_run(path, repeat, env, cap=1800.0, extra=()):
             stages.append(
                 dict(
                     report["timings"],
+                    process_cpu=cpu,
                     **{
                         f"{stage}_peak_mib": mib
                         for stage, mib in report.get("peak_memory_mib", {}).items()
@@ -150,7 +154,7 @@ def literal_run(system, cap, singular):
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "literal.sing"
         path.write_text(script)
-        wall, peak, code, _ = timed([singular, "-q", "--no-rc", str(path)], timeout=cap, cwd=folder)
+        wall, peak, _, _, _ = timed([singular, "-q", "--no-rc", str(path)], timeout=cap, cwd=folder)
     return wall, peak
 
 
@@ -164,7 +168,7 @@ def macaulay2_run(system, cap):
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "bench.m2"
         path.write_text(script)
-        wall, peak, code, out = timed([m2, "--script", str(path)], timeout=cap, cwd=folder)
+        wall, peak, _, out, _ = timed([m2, "--script", str(path)], timeout=cap, cwd=folder)
     inside = None
     for line in out.splitlines():
         if line.startswith("@@MECHRECON seconds"):
@@ -444,9 +448,9 @@ def eight_r_section(args, env):
     return lines
 
 
-def presentation_rows(path, repeat, env, cap=1800.0, labels=None):
-    """Table rows of the mechanism in each of its presentations (only `labels`, when given): the median
-    wall time and its ratio to the best; "> cap" for a run that did not finish."""
+def presentation_times(path, repeat, env, cap=1800.0, labels=None):
+    """(label, median wall time or None past the cap) of the mechanism in each of its presentations
+    (only `labels`, when given)."""
     rows = []
     with tempfile.TemporaryDirectory() as folder:
         import yaml
@@ -458,6 +462,13 @@ def presentation_rows(path, repeat, env, cap=1800.0, labels=None):
             variant.write_text(yaml.safe_dump(data, sort_keys=False))
             rows.append((label, summary(mechrecon_run(variant, repeat, env, cap=cap)[0])[0]))
             print(path.stem, label, fmt(rows[-1][1]), flush=True)
+    return rows
+
+
+def presentation_rows(path, repeat, env, cap=1800.0, labels=None):
+    """Table rows of the mechanism in each of its presentations (only `labels`, when given): the median
+    wall time and its ratio to the best; "> cap" for a run that did not finish."""
+    rows = presentation_times(path, repeat, env, cap, labels)
     best = min((t for _, t in rows if t is not None), default=None)
     return [
         f"| {label} | {fmt(t) if t else f'> {cap:.0f} s'} | {f'{t / best:.2f}' if t and best else '—'} |"
@@ -501,16 +512,22 @@ def main():
         "the decomposition (eliminants, relations, the exact real test). The whole `mechrecon analyze` also "
         "computes transitions, circuits and a numerical verification, which the other two pipelines do not: "
         "the last two columns compare the same algebra (saturation and decomposition) with mechrecon's "
-        "decomposition stage.",
+        "decomposition stage. CPU is the user and system time of the process and of the engine runs "
+        "it waited for (a race's losing candidates count).",
+    ]
+    if not args.quick:
+        lines += targets_section(env, args.repeat)
+    lines += [
         "",
         "## Every library mechanism",
         "",
-        "| mechanism | joints | mechrecon analyze | peak: process / decomposition / transitions | equations "
+        "| mechanism | joints | mechrecon analyze | CPU | peak: process / decomposition / transitions "
+        "| equations "
         "| decomposition | real test | transitions "
         "| circuits | verification | paper-literal (Singular) "
         "| Macaulay2 (process / inside) | literal ÷ mechrecon "
         "| M2 ÷ mechrecon | literal ÷ decomposition | M2 inside ÷ decomposition |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for path in files:
         mechanism = load_mechanism(path)
@@ -543,7 +560,7 @@ def main():
         m2_algebra = times(m2_inside / decomposition) if m2_inside and decomposition else "—"
         lines.append(
             f"| {path.stem} | {len(mechanism.joints)} | {fmt(median)} ± {fmt(spread)} "
-            f"| {peak_cell(peak, medians)} "
+            f"| {fmt(medians.get('process_cpu'))} | {peak_cell(peak, medians)} "
             f"| {columns} | {fmt(literal) if literal else f'> {args.literal_cap:.0f} s'} "
             f"| {fmt(m2_wall)} / {fmt(m2_inside)} | {ratio} | {m2_ratio} | {literal_algebra} | {m2_algebra} |"
         )

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -43,3 +44,17 @@ def print_section(section: Callable[[dict, int], list[str]], description: str, r
     parser.add_argument("--runs", type=int, default=runs)
     args = parser.parse_args()
     print("\n".join(section(environment(), args.runs)))
+
+
+def replace_section(text: str, heading: str, lines: list[str]) -> str:
+    """RESULTS.md's text with the section headed `heading` replaced by `lines` (a section measured
+    alone), or with `lines` put before the first section when there is none such."""
+    sections = re.split(r"(?m)^(?=## )", text)
+    body = "\n".join(lines).strip("\n") + "\n\n"
+    for k, section in enumerate(sections):
+        if section.startswith(heading + "\n"):
+            sections[k] = body
+            return "".join(sections)
+    first = next((k for k, s in enumerate(sections) if s.startswith("## ")), len(sections))
+    sections.insert(first, body)
+    return "".join(sections)
