@@ -386,11 +386,23 @@ TRIED = """## What was tried (Singular CPU seconds on the 7R unless stated)
   projection certificate cannot exist there, and its tries cost 6 s a mode (three cut at 2 s), where
   absPrimdecGTZ answers in 0.05 s. **A generator in one variable, irreducible of degree 2 or more,
   proves the mode splits** and skips the tries: 15.6 s to 2.9 s for the whole analysis.
-- Circuits' critical points: the trihedral Bricard and the Sarrus 6R spend TORUS_ATTEMPT (8 s) on
-  the complex curve before the real curve answers in 0.35 s and 4.4 s; the symmetric Bricards need
-  the complex curve (their real one does not finish in 20 s). Starting the real curve when the
-  complex one has not answered after a delay, and taking the first answer, would save about 11 s
-  of the library's 116 s; not built (the winner would decide the reported samples and method).
+- Circuits' critical points: the trihedral Bricard and the Sarrus 6R spent TORUS_ATTEMPT (8 s) on
+  the complex curve before the real curve answered in 0.35 s and 4.4 s; the symmetric Bricards need
+  the complex curve (their real one does not finish in 20 s). A delayed race would have saved
+  about 11 s of the library's 116 s, but its winner would decide the reported samples. The cause:
+  the plane method tried only the pairs of two-variable generators, and on the trihedral Bricard
+  each of those four relates its pair by a Moebius map (u2 u6 + 2 u2 - 2 u6 - 1), so no projection
+  was birational. Every other pair is birational there and answers in about 10 ms (15 pairs, the
+  slowest 0.1 s). **Every pair is now tried, those of two-variable generators first**: trihedral
+  Bricard circuits 8.4 s to 0.17 s (whole analysis 10.2 s to 2.1 s), Sarrus 6R 11.2 s to 1.6 s
+  (13.5 s to 3.2 s), the library 106 s to 84 s in one alternating run, every circuit and branch
+  count the same.
+- Circuits of a 2-DOF mode, more tries (Sarrus 7R mode, 2026-12-25): the critical points of a
+  linear f on the surface in the u's (7 random combinations of its 39 generators in logarithmic
+  coordinates, with f's gradient: the 6-minors of an 8x7 matrix) did not get past the minors in
+  300 s; those of f on the birational hypersurface h(u1, u4, u5) (three 2x2 minors in 3 variables)
+  did not finish in 300 s either: the projection's image is singular along a curve (its double
+  curve), so every level of f meets the singular locus, and the critical scheme is not finite.
 """
 
 

@@ -15,8 +15,10 @@ part):
    than the real form has), since on the torus |u_j| = 1 the function f = sum c_j x_j is the rational
    function G = sum c_j (u_j + 1/u_j)/2, and at a real point of P the real tangent spans the complex
    one: f is critical on C exactly where G is critical on P.
-   a. The plane projection (modes without prismatic joints): a pair (u_a, u_b) of variables of a
-      two-variable generator, and a Groebner basis of P lexicographic in the other variables that holds
+   a. The plane projection (modes without prismatic joints): a pair (u_a, u_b) of variables, those of
+      a two-variable generator first, then every other pair (a two-variable generator often relates its
+      pair by a Moebius map, so that the projection onto it is not birational, while two unrelated
+      variables are), and a Groebner basis of P lexicographic in the other variables that holds
       g(u_a, u_b) and, for each other v, D_v(u_a, u_b) v + (terms in lower variables): P is then
       birational to the plane curve g = 0 off the points where some D_v vanishes. With
       f = c_a x_a + c_b x_b, Z = P + (G_a g_b - G_b g_a) * prod D_v (cleared of denominators).
