@@ -12,7 +12,6 @@ import argparse
 import json
 import os
 import platform
-import re
 import shutil
 import statistics
 import subprocess
@@ -26,7 +25,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT), str(Path(__file__).resolve().parent)]  # mechrecon; benchmarks/*.py
 
 from multiloop import multiloop_section  # noqa: E402
-from sections import environment  # noqa: E402
+from sections import environment, split_sections  # noqa: E402
 from startup import startup_section  # noqa: E402
 from sweep import sweep_section  # noqa: E402
 from targets import targets_section  # noqa: E402
@@ -277,8 +276,7 @@ KEPT = ("## Old against new", "## Soak")
 
 def comparisons(text: str) -> str:
     """The sections of RESULTS.md headed by one of KEPT: kept when the rest is measured again."""
-    sections = re.split(r"(?m)^(?=## )", text)
-    return "".join("\n" + s.rstrip("\n") + "\n" for s in sections if s.startswith(KEPT))
+    return "".join("\n" + s.rstrip("\n") + "\n" for s in split_sections(text) if s.startswith(KEPT))
 
 
 TRIED = """## What was tried (Singular CPU seconds on the 7R unless stated)

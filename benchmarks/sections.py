@@ -46,10 +46,15 @@ def print_section(section: Callable[[dict, int], list[str]], description: str, r
     print("\n".join(section(environment(), args.runs)))
 
 
+def split_sections(text: str) -> list[str]:
+    """RESULTS.md's text cut before each `## ` heading (the first piece is what precedes them)."""
+    return re.split(r"(?m)^(?=## )", text)
+
+
 def replace_section(text: str, heading: str, lines: list[str]) -> str:
     """RESULTS.md's text with the section headed `heading` replaced by `lines` (a section measured
     alone), or with `lines` put before the first section when there is none such."""
-    sections = re.split(r"(?m)^(?=## )", text)
+    sections = split_sections(text)
     body = "\n".join(lines).strip("\n") + "\n\n"
     for k, section in enumerate(sections):
         if section.startswith(heading + "\n"):

@@ -13,6 +13,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Callable
 
 from sections import print_section
 
@@ -22,7 +23,7 @@ FILE = "mechanisms/bennett.yaml"
 FAKE_ENGINE = '#!/bin/sh\ndate +%s.%N >> "$0.started"\nexit 1\n'
 
 
-def _run(argv: list[str], env: dict) -> float:
+def wall_of(argv: list[str], env: dict) -> float:
     start = time.time()
     subprocess.run(argv, cwd=ROOT, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return time.time() - start
@@ -62,6 +63,16 @@ def _top_imports(args: list[str], env: dict, count: int) -> list[tuple[str, floa
     return ranked[:count]
 
 
+def in_turn(cases: dict[str, Callable[[], float]], runs: int) -> dict[str, list[float]]:
+    """Each case's seconds over `runs` rounds, the cases measured in turn within a round, so that a
+    busy moment of the machine hits every case."""
+    seconds: dict[str, list[float]] = {name: [] for name in cases}
+    for _ in range(runs):
+        for name, measure in cases.items():
+            seconds[name].append(measure())
+    return seconds
+
+
 def startup_section(env: dict, runs: int = 9) -> list[str]:
     """The lines of the section: medians of `runs` runs, the commands measured in turn."""
     with tempfile.TemporaryDirectory(prefix="mechrecon-fake-engine-") as folder:
@@ -70,22 +81,19 @@ def startup_section(env: dict, runs: int = 9) -> list[str]:
         engine.chmod(0o755)
         python = sys.executable
         cases = {
-            "`python -c pass`": lambda: _run([python, "-c", "pass"], env),
-            f"`mechrecon validate {FILE}`": lambda: _run(
+            "`python -c pass`": lambda: wall_of([python, "-c", "pass"], env),
+            f"`mechrecon validate {FILE}`": lambda: wall_of(
                 [python, "-m", "mechrecon", "validate", FILE], env
             ),
-            "`mechrecon --help`": lambda: _run([python, "-m", "mechrecon", "--help"], env),
-            f"`mechrecon equations {FILE}`": lambda: _run(
+            "`mechrecon --help`": lambda: wall_of([python, "-m", "mechrecon", "--help"], env),
+            f"`mechrecon equations {FILE}`": lambda: wall_of(
                 [python, "-m", "mechrecon", "equations", FILE], env
             ),
             f"`mechrecon analyze {FILE}` up to its first engine run": lambda: _until_engine(
                 engine, env
             ),
         }
-        seconds: dict[str, list[float]] = {name: [] for name in cases}
-        for _ in range(runs):  # in turn, so that a busy moment of the machine hits every command
-            for name, measure in cases.items():
-                seconds[name].append(measure())
+        seconds = in_turn(cases, runs)
         base = statistics.median(seconds["`python -c pass`"])
         lines = [
             "",

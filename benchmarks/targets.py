@@ -39,14 +39,9 @@ class SideBySide:
     m2: Optional[float]  # median wall seconds of Macaulay2's process on the same equations
 
 
-def _median(values) -> Optional[float]:
-    done = [v for v in values if v is not None]
-    return statistics.median(done) if done else None
-
-
 def side_by_side(path: Path, runs: int, env: dict) -> SideBySide:
     """`runs` analyses of the file and as many Macaulay2 runs on its equations, alternating."""
-    from run import macaulay2_run, mechrecon_run
+    from run import macaulay2_run, mechrecon_run, summary
 
     from mechrecon.algebra.loop import loop_system
     from mechrecon.model.mechanism import load_mechanism
@@ -58,7 +53,7 @@ def side_by_side(path: Path, runs: int, env: dict) -> SideBySide:
         walls += wall
         cpus += [s.get("process_cpu") for s in stages]
         m2.append(macaulay2_run(system, M2_CAP)[0])
-    return SideBySide(_median(walls), _median(cpus), _median(m2))
+    return SideBySide(summary(walls)[0], summary(cpus)[0], summary(m2)[0])
 
 
 def _ratio(value: Optional[float]) -> str:
@@ -77,14 +72,17 @@ def _verdict(value: Optional[float], target: float, at_least: bool, cut: bool = 
 
 def _validate_ratio(env: dict, runs: int) -> float:
     """`mechrecon validate` ÷ `python -c pass`, medians of `runs`, the two in turn."""
-    from startup import FILE, _run
+    from startup import FILE, in_turn, wall_of
 
     python = sys.executable
-    bare, validate = [], []
-    for _ in range(runs):
-        bare.append(_run([python, "-c", "pass"], env))
-        validate.append(_run([python, "-m", "mechrecon", "validate", FILE], env))
-    return statistics.median(validate) / statistics.median(bare)
+    seconds = in_turn(
+        {
+            "bare": lambda: wall_of([python, "-c", "pass"], env),
+            "validate": lambda: wall_of([python, "-m", "mechrecon", "validate", FILE], env),
+        },
+        runs,
+    )
+    return statistics.median(seconds["validate"]) / statistics.median(seconds["bare"])
 
 
 def _worst_presentation(path: Path, env: dict, cap: float, labels=None) -> Optional[float]:
@@ -97,9 +95,9 @@ def _worst_presentation(path: Path, env: dict, cap: float, labels=None) -> Optio
     return max(times) / min(times)
 
 
-def targets_section(env: dict, runs: int = 3) -> list[str]:
-    """The lines of the section."""
-    from run import EIGHT_R_PRESENTATIONS, mechrecon_run
+def targets_section(env: dict, runs: int = 3, preface: str = "") -> list[str]:
+    """The lines of the section; `preface` opens its paragraph (e.g. when it was measured alone)."""
+    from run import EIGHT_R_PRESENTATIONS, mechrecon_run, summary
 
     seven = side_by_side(SEVEN_R, runs, env)
     unit = seven.m2
@@ -110,14 +108,13 @@ def targets_section(env: dict, runs: int = 3) -> list[str]:
     }
     ratios = {name: m.m2 / m.ours for name, m in library.items() if m.m2 is not None and m.ours}
     fourbars = {name: r for name, r in ratios.items() if name.startswith(FOURBAR_PREFIX)}
-    eight = _median(mechrecon_run(EIGHT_R, runs, env, cap=20 * (unit or M2_CAP))[0])
+    cap = 20 * (unit or M2_CAP)  # a run of the 8R or of a presentation
+    eight = summary(mechrecon_run(EIGHT_R, runs, env, cap=cap)[0])[0]
     generic_cap = GENERIC_CAP_UNITS * (unit or M2_CAP)
     generic = mechrecon_run(GENERIC_7R, 1, env, cap=generic_cap)[0][0]
     validate = _validate_ratio(env, 9)
-    seven_presentations = _worst_presentation(SEVEN_R, env, 20 * (unit or M2_CAP))
-    eight_presentations = _worst_presentation(
-        EIGHT_R, env, 20 * (unit or M2_CAP), EIGHT_R_PRESENTATIONS
-    )
+    seven_presentations = _worst_presentation(SEVEN_R, env, cap)
+    eight_presentations = _worst_presentation(EIGHT_R, env, cap, EIGHT_R_PRESENTATIONS)
 
     def lowest(found: dict) -> str:
         name = min(found, key=found.get)
@@ -204,7 +201,7 @@ def targets_section(env: dict, runs: int = 3) -> list[str]:
         "",
         HEADING,
         "",
-        f"The performance issue's targets, measured in this run. Medians of {runs} runs, cache off, "
+        f"{preface}The performance issue's targets, measured in this run. Medians of {runs} runs, cache off, "
         "`mechrecon analyze` and Macaulay2 (saturate, minimalPrimes, as a process) alternating on each "
         "file. CPU is the user and system time of `analyze` and of the engine runs it waited for. "
         f"The unit is Macaulay2's 7R on this machine: {unit:.2f} s."
@@ -226,13 +223,14 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--write", action="store_true", help="replace the section in RESULTS.md")
     args = parser.parse_args()
-    lines = targets_section(environment(), args.runs)
+    preface = (
+        f"Measured alone on {date.today().isoformat()} (`python benchmarks/targets.py --write`). "
+        if args.write
+        else ""
+    )
+    lines = targets_section(environment(), args.runs, preface)
     print("\n".join(lines))
     if args.write:
-        lines[3] = (
-            f"Measured alone on {date.today().isoformat()} (`python benchmarks/targets.py --write`). "
-            + lines[3]
-        )
         results = Path(__file__).resolve().parent / "RESULTS.md"
         results.write_text(replace_section(results.read_text(), HEADING, lines))
 
