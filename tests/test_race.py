@@ -15,6 +15,13 @@ script="$5"
 case "$(cat "$script")" in
   slow*) echo $$ > "{pids}/slow.pid"; sleep 30; echo "@@MECHRECON done 1";;
   fail*) echo "   ? error occurred in script";;
+  waitflag*) echo $$ > "{pids}/slow.pid"; while [ ! -e "{pids}/flag" ]; do sleep 0.05; done
+    echo "@@MECHRECON resumed"; echo "@@MECHRECON done 1";;
+  look*) while [ ! -s "{pids}/slow.pid" ]; do sleep 0.05; done
+    sed 's/.*) //' "/proc/$(cat "{pids}/slow.pid")/stat" | cut -c1 > "{pids}/state"
+    touch "{pids}/flag"
+    case "$(cat "$script")" in *fails*) echo "   ? error occurred in script";; esac
+    echo "@@MECHRECON looked"; echo "@@MECHRECON done 1";;
   after*) while [ ! -s "{pids}/slow.pid" ]; do sleep 0.05; done
     echo "@@MECHRECON fast"; echo "@@MECHRECON done 1";;
   *) echo "@@MECHRECON fast"; echo "@@MECHRECON done 1";;
@@ -89,3 +96,32 @@ def test_a_late_candidate_waits_its_delay_while_another_runs(fake):
     start = time.monotonic()
     winner, _ = race(profile, _candidates(("slow", "slow"), ("late", "fast"), late=0.5), timeout=60)
     assert winner.name == "late" and time.monotonic() - start >= 0.5
+
+
+def test_a_late_candidate_pauses_the_last_running_one_when_the_cores_are_taken(fake, monkeypatch):
+    profile, folder = fake
+    monkeypatch.setattr("mechrecon.engines.race.cores", lambda: 1)
+    winner, result = race(
+        profile, _candidates(("first", "waitflag"), ("late", "look"), late=0.5), timeout=60
+    )
+    assert winner.name == "late" and "@@MECHRECON looked" in result.output
+    assert (folder / "state").read_text().strip() == "T"  # stopped while the late one ran
+
+
+def test_a_paused_candidate_goes_on_when_the_late_one_fails(fake, monkeypatch):
+    profile, folder = fake
+    monkeypatch.setattr("mechrecon.engines.race.cores", lambda: 1)
+    winner, result = race(
+        profile, _candidates(("first", "waitflag"), ("late", "look fails"), late=0.5), timeout=60
+    )
+    assert (folder / "state").read_text().strip() == "T"
+    assert winner.name == "first" and "@@MECHRECON resumed" in result.output
+
+
+def test_a_late_candidate_pauses_nothing_while_a_core_is_free(fake, monkeypatch):
+    profile, folder = fake
+    monkeypatch.setattr("mechrecon.engines.race.cores", lambda: 2)
+    winner, _ = race(
+        profile, _candidates(("first", "waitflag"), ("late", "look"), late=0.5), timeout=60
+    )
+    assert winner.name == "late" and (folder / "state").read_text().strip() in "SR"

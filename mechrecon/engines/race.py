@@ -4,20 +4,71 @@ killed.
 No single strategy is fast everywhere (the 7R, the Bricard linkages and the split-link 8R each favour
 another one: benchmarks/RESULTS.md). Racing them on the machine's cores costs at most the fastest one's
 time (plus sharing a core), instead of the slowest one's. A costly fallback may start late (its
-Candidate.delay), so that the cheap candidates keep the cores when they are fast.
+Candidate.delay), so that the cheap candidates keep the cores when they are fast. When it starts on a
+machine whose cores are all taken by the race, the last-listed running candidate is paused (SIGSTOP)
+for it, and goes on (SIGCONT) when another candidate fails: more racers than cores would only share
+them, and slow the fallback that the delay has shown to be needed.
 """
 
 from __future__ import annotations
 
+import os
 import queue
+import signal
 import threading
 import time
 from collections.abc import Sequence
+from typing import Optional
 
 from mechrecon.engines import run
 from mechrecon.engines.base import Candidate, Profile, RunResult
+from mechrecon.engines.limits import cores
 from mechrecon.engines.processes import end_group
 from mechrecon.errors import EngineError
+
+
+def _signal_group(proc, signum: int) -> None:
+    try:
+        os.killpg(proc.pid, signum)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+class _Seats:
+    """The race's running engines, one per candidate index, and which of them are paused: a late
+    candidate takes a core from the last-listed running one; a failure gives it back."""
+
+    def __init__(self, cores: int):
+        self.cores = cores
+        self.running: dict[int, object] = {}
+        self.paused: list[int] = []
+        self.lock = threading.Lock()
+
+    def started(self, index: int, proc) -> None:
+        with self.lock:
+            self.running[index] = proc
+
+    def make_room(self) -> None:
+        """Pause running candidates until one core is free for a late one."""
+        with self.lock:
+            while len(self.running) - len(self.paused) >= self.cores:
+                active = [i for i in self.running if i not in self.paused]
+                if not active:
+                    return
+                last = max(active)
+                _signal_group(self.running[last], signal.SIGSTOP)
+                self.paused.append(last)
+
+    def ended(self, index: int) -> None:
+        """Candidate `index` is done (failed or cancelled): a paused one takes its core back."""
+        with self.lock:
+            self.running.pop(index, None)
+            if index in self.paused:
+                self.paused.remove(index)
+            elif self.paused:
+                first = min(self.paused)
+                self.paused.remove(first)
+                _signal_group(self.running[first], signal.SIGCONT)
 
 
 def race(
@@ -51,44 +102,54 @@ def race(
     processes: list = []
     lock = threading.Lock()
     results: queue.Queue = queue.Queue()
+    seats = _Seats(cores())
 
-    def register(proc) -> None:
+    def register(index: int, proc) -> None:
         with lock:
             processes.append(proc)
             late = cancel.is_set()
         if late:
             end_group(proc)
+        else:
+            seats.started(index, proc)
 
-    def runner(candidate: Candidate) -> None:
+    def runner(index: int, candidate: Candidate) -> None:
         started = time.monotonic()
         if candidate.delay > 0:
             hurry.wait(candidate.delay)
+            if not cancel.is_set():
+                seats.make_room()
         if cancel.is_set():
             results.put((candidate, None, None))
             return
         waited = time.monotonic() - started
+        outcome: tuple[Candidate, Optional[RunResult], Optional[BaseException]]
+        outcome = (candidate, None, None)
         try:
-            results.put(
-                (
-                    candidate,
-                    run.run_script(
-                        profile,
-                        candidate.script,
-                        max(timeout - waited, 1.0),
-                        keep_dir=keep_dir,
-                        name=candidate.name,
-                        cancel=cancel,
-                        on_start=register,
-                    ),
-                    None,
-                )
+            outcome = (
+                candidate,
+                run.run_script(
+                    profile,
+                    candidate.script,
+                    max(timeout - waited, 1.0),
+                    keep_dir=keep_dir,
+                    name=candidate.name,
+                    cancel=cancel,
+                    on_start=lambda proc: register(index, proc),
+                ),
+                None,
             )
         except run.Cancelled:
-            results.put((candidate, None, None))
+            pass
         except BaseException as error:  # reported to the caller through the queue
-            results.put((candidate, None, error))
+            outcome = (candidate, None, error)
+        if outcome[1] is None:
+            seats.ended(index)
+        results.put(outcome)
 
-    threads = [threading.Thread(target=runner, args=(c,), daemon=True) for c in candidates]
+    threads = [
+        threading.Thread(target=runner, args=(i, c), daemon=True) for i, c in enumerate(candidates)
+    ]
     errors = []
     winner = None
     try:
