@@ -175,6 +175,17 @@ def test_a_smooth_rational_point_of_the_image_proves_absolute_primality():
 
 
 @pytest.mark.requires_singular
+def test_the_point_search_goes_past_a_value_that_leaves_no_equation():
+    # h = u1 u2 + u2 + u3 on the surface u4 = 1: at u2 = u3 = 0 nothing is left to solve for u1; the
+    # search takes the next values (a `continue` there once looped until the time limit)
+    mode = SimpleNamespace(generators=("u1*u2+u2+u3", "u4-1"), dimension=2)
+    reason = projection_certificate.absolutely_prime_by_projection(
+        _fourbar_system(), mode, _singular
+    )
+    assert reason is not None and "(u1, u2, u3)" in reason
+
+
+@pytest.mark.requires_singular
 def test_no_certificate_for_a_prime_that_splits_over_c():
     # u1^2 + u2^2 = 0 is prime over Q and two lines over Q(I); its one rational point (0, 0) is
     # singular, so no projection may certify it
