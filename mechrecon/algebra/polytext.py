@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable
+from typing import Optional
 
 import sympy
 
@@ -11,6 +12,12 @@ from mechrecon.errors import EngineError
 
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 _ALLOWED = re.compile(r"^[0-9A-Za-z_^*+\-/() ]+$")
+# One term of Singular's expanded form: a sign, a coefficient (p, p/q, or a polynomial in the field's
+# parameter in parentheses) and a monomial (x^e*y*...).
+_TERM = re.compile(
+    r"([+-]?)(?:(\d+)(?:/(\d+))?|\(([^()]*)\))?((?:\*?[A-Za-z_][A-Za-z_0-9]*(?:\^\d+)?)*)"
+)
+_FACTOR = re.compile(r"\*?([A-Za-z_][A-Za-z_0-9]*)(?:\^(\d+))?")
 
 
 def symbols_for(names: Iterable[str]) -> dict[str, sympy.Symbol]:
@@ -27,4 +34,42 @@ def to_sympy(text: str, table: dict[str, sympy.Symbol]) -> sympy.Expr:
     unknown = {name for name in _IDENT.findall(text) if name not in table}
     if unknown:
         raise EngineError(f"unexpected names {sorted(unknown)} in Singular output: {text[:120]!r}")
+    expanded = _expanded(text.replace(" ", ""), table)
+    if expanded is not None:
+        return expanded
     return sympy.sympify(text.replace("^", "**"), locals=dict(table), rational=True)
+
+
+def _expanded(text: str, table: dict[str, sympy.Symbol]) -> Optional[sympy.Expr]:
+    """The polynomial of a text in Singular's expanded form, built term by term (several times
+    faster than sympy's parser); None for any other text, which sympy's parser then reads."""
+    terms = []
+    position = 0
+    while position < len(text):
+        match = _TERM.match(text, position)
+        if match is None:  # never: every part of the pattern may be empty
+            return None
+        sign, numerator, denominator, inner, monomial = match.groups()
+        end = match.end()
+        has_coefficient = numerator is not None or inner is not None
+        if end == position or (position > 0 and not sign):
+            return None
+        if not has_coefficient and not monomial:
+            return None
+        if monomial and monomial.startswith("*") != has_coefficient:
+            return None
+        if inner is not None:
+            coefficient = _expanded(inner, table)
+            if coefficient is None:
+                return None
+        elif numerator is not None:
+            coefficient = sympy.Rational(int(numerator), int(denominator or 1))
+        else:
+            coefficient = sympy.S.One
+        factors = [coefficient]
+        for name, exponent in _FACTOR.findall(monomial):
+            factors.append(table[name] ** int(exponent) if exponent else table[name])
+        term = sympy.Mul(*factors)
+        terms.append(-term if sign == "-" else term)
+        position = end
+    return sympy.Add(*terms) if terms else None
