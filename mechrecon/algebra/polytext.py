@@ -37,7 +37,10 @@ def to_sympy(text: str, table: dict[str, sympy.Symbol]) -> sympy.Expr:
     expanded = _expanded(text.replace(" ", ""), table)
     if expanded is not None:
         return expanded
-    return sympy.sympify(text.replace("^", "**"), locals=dict(table), rational=True)
+    try:
+        return sympy.sympify(text.replace("^", "**"), locals=dict(table), rational=True)
+    except (sympy.SympifyError, SyntaxError, TypeError) as error:
+        raise EngineError(f"unreadable polynomial text from Singular: {text[:120]!r}") from error
 
 
 def _expanded(text: str, table: dict[str, sympy.Symbol]) -> Optional[sympy.Expr]:
