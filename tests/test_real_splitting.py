@@ -2,6 +2,7 @@
 conjugate components over C, each with real points, is two motion modes."""
 
 import dataclasses
+import re
 import subprocess
 from pathlib import Path
 from types import SimpleNamespace
@@ -183,6 +184,42 @@ def test_the_point_search_goes_past_a_value_that_leaves_no_equation():
         _fourbar_system(), mode, _singular
     )
     assert reason is not None and "(u1, u2, u3)" in reason
+
+
+def _tries_in(script: str) -> int:
+    return len(re.findall(r"^mechrecon_orders\[\d+\] = ", script, re.MULTILINE))
+
+
+@pytest.mark.requires_singular
+def test_the_tries_in_one_run_certify_as_each_alone():
+    # u2 = u3 = u1^2: the projection onto (u2, u3) is two to one, the next one, onto (u1, u2), is
+    # birational with the smooth point (0, 0); one run answers, and each try alone says the same
+    mode = SimpleNamespace(generators=("u3-u2", "u2-u1^2", "u4+1"), dimension=1)
+    runs = []
+
+    def counted(script, name, budget):
+        runs.append(_tries_in(script))
+        return _singular(script, name, budget)
+
+    together = projection_certificate.absolutely_prime_by_projection(
+        _fourbar_system(), mode, counted
+    )
+    assert together is not None and "(u1, u2)" in together
+    assert len(runs) == 1 and runs[0] == len(
+        projection_certificate.candidate_projections(mode.generators, ["u1", "u2", "u3", "u4"], 1)
+    )
+
+    def slow_together(script, name, budget):
+        runs.append(_tries_in(script))
+        if runs[-1] > 1:
+            raise EngineTimeout("the tries together ran out of time")
+        return _singular(script, name, budget)
+
+    runs.clear()
+    alone = projection_certificate.absolutely_prime_by_projection(
+        _fourbar_system(), mode, slow_together
+    )
+    assert alone == together and runs[1:] == [1, 1]  # (u2, u3), then (u1, u2)
 
 
 @pytest.mark.requires_singular

@@ -95,7 +95,7 @@ def _scripts(system):
         ),
         (
             "singular/absolute-projection",
-            projection_script(system, mode, tuple(system.variable_names[:2])),
+            projection_script(system, mode, [tuple(system.variable_names[:2])]),
         ),
         ("macaulay2/decompose", m2.decomposition_script(system)),
         ("macaulay2/transitions", m2.transitions_script(system, modes)),

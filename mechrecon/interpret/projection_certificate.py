@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import itertools
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Optional
 
 from mechrecon.engines.records import records
@@ -48,43 +48,71 @@ def candidate_projections(generators, names, dimension: int) -> list[tuple[str, 
     return found + [c for c in rest if c not in found]
 
 
-def projection_script(system, mode, projection: tuple[str, ...]) -> str:
+def projection_script(system, mode, projections: Sequence[tuple[str, ...]]) -> str:
+    """The script that tries `projections` in turn, until one certifies."""
     names = list(system.variable_names)
-    order = [n for n in names if n not in projection] + list(projection)
+    orders = [
+        [n for n in names if n not in projection] + list(projection) for projection in projections
+    ]
     return render(
         "absolute-projection",
         system,
         purpose="absolute primality of a motion mode through a birational projection",
         generators=list(mode.generators),
-        projection_order=order,
+        projection_orders=orders,
         dimension=mode.dimension,
     )
+
+
+def _certificate(projections: Sequence[tuple[str, ...]], output: str) -> Optional[str]:
+    """The description of the first try in `output` that certifies, or None."""
+    tries: list[dict[str, str]] = []
+    for words, payload in records(output):
+        if words and words[0] == "try":
+            tries.append({})
+        elif tries and words and words[0] in ("birational", "irreducible"):
+            tries[-1][words[0]] = words[1]
+        elif tries and words and words[0] == "point":
+            tries[-1]["point"] = ", ".join(f"{line} = 0" for line in payload)
+    for projection, flags in zip(projections, tries):
+        if (
+            flags.get("birational") == "1"
+            and flags.get("irreducible") == "1"
+            and flags.get("point")
+        ):
+            return (
+                f"absolutely prime: birational onto an irreducible hypersurface in "
+                f"({', '.join(projection)}) with a smooth point over the field ({flags['point']})"
+            )
+    return None
 
 
 def absolutely_prime_by_projection(system, mode, run: Callable[..., str]) -> Optional[str]:
     """The certificate's one-line description when one of the candidate projections gives it, else
     None (then the mode is decided another way). `run(script, name, budget)` runs a script."""
     names = list(system.variable_names)
+    projections = candidate_projections(mode.generators, names, mode.dimension)[:ATTEMPTS]
+    try:
+        output = run(projection_script(system, mode, projections), "absolute-projection", ATTEMPT)
+    except EngineTimeout:
+        return _one_by_one(system, mode, projections, run)
+    return _certificate(projections, output)
+
+
+def _one_by_one(system, mode, projections, run: Callable[..., str]) -> Optional[str]:
+    """Each try alone, within ATTEMPT seconds of its own; none after TIMEOUTS ran out of time."""
     timeouts = 0
-    for projection in candidate_projections(mode.generators, names, mode.dimension)[:ATTEMPTS]:
-        script = projection_script(system, mode, projection)
+    for projection in projections:
         try:
-            output = run(script, "absolute-projection", ATTEMPT)
+            output = run(
+                projection_script(system, mode, [projection]), "absolute-projection", ATTEMPT
+            )
         except EngineTimeout:
             timeouts += 1  # this projection's basis is dear: the next one, or absPrimdecGTZ
             if timeouts == TIMEOUTS:
                 return None
             continue
-        flags: dict[str, str] = {}
-        point = None
-        for words, payload in records(output):
-            if words and words[0] in ("birational", "irreducible"):
-                flags[words[0]] = words[1]
-            elif words and words[0] == "point":
-                point = ", ".join(f"{line} = 0" for line in payload)
-        if flags.get("birational") == "1" and flags.get("irreducible") == "1" and point:
-            return (
-                f"absolutely prime: birational onto an irreducible hypersurface in "
-                f"({', '.join(projection)}) with a smooth point over the field ({point})"
-            )
+        certificate = _certificate([projection], output)
+        if certificate is not None:
+            return certificate
     return None
