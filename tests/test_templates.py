@@ -198,6 +198,14 @@ def test_template_sources_fit():
                 assert len(line) <= WIDTH, f"{path.name}:{number}"
 
 
+def test_no_singular_template_uses_continue():
+    # in Singular, `continue` skips a for loop's increment: the loop then never ends (the projection
+    # certificate's point search once ran into its time limit so)
+    for path in (templates_dir() / "singular").glob("*.j2"):
+        code = "\n".join(line.split("//", 1)[0] for line in path.read_text().splitlines())
+        assert not re.search(r"\bcontinue\s*;", code), path.name
+
+
 def test_records_are_printed_by_one_macro_per_engine():
     for folder in ("singular", "macaulay2"):
         printing = {
