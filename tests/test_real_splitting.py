@@ -8,6 +8,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
+import yaml
 
 from conftest import MECHANISMS
 from mechrecon.errors import EngineTimeout
@@ -220,6 +221,42 @@ def test_the_tries_in_one_run_certify_as_each_alone():
         _fourbar_system(), mode, slow_together
     )
     assert alone == together and runs[1:] == [1, 1]  # (u2, u3), then (u1, u2)
+
+
+DONE_ONLY = "@@MECHRECON done 1\n"  # a run that certified nothing
+
+
+def test_the_projection_tries_do_not_depend_on_the_joint_numbers(tmp_path):
+    # the 7R written from its fourth joint: every try's script is the first file's, renamed (the
+    # projections follow the ring's order, the canonical presentation's, not the joint numbers)
+    data = yaml.safe_load((MECHANISMS / "kong2017-7r.yaml").read_text())
+    data.pop("expect", None)
+    data["joints"] = data["joints"][3:] + data["joints"][:3]
+    (tmp_path / "rotated.yaml").write_text(yaml.safe_dump(data))
+    first = computation_system(load_mechanism(MECHANISMS / "kong2017-7r.yaml"))
+    second = computation_system(load_mechanism(tmp_path / "rotated.yaml"))
+    to_first = {f"u{j}": f"u{(j + 2) % 7 + 1}" for j in range(1, 8)}
+    assert [to_first[n] for n in second.ordered_names] == list(first.ordered_names)
+
+    def renamed(text, names):
+        return re.sub(r"\bu\d+\b", lambda m: names[m.group(0)], text)
+
+    generators = ("u1*u2+u3-2", "u4-u1^2", "u5+u6*u7-1", "u2-u6", "u3*u5-u7")
+    scripts: dict[str, list[str]] = {}
+    for label, system, mode_generators in (
+        ("first", first, generators),
+        ("second", second, [renamed(g, {v: k for k, v in to_first.items()}) for g in generators]),
+    ):
+        mode = SimpleNamespace(generators=tuple(mode_generators), dimension=1)
+        captured = scripts[label] = []
+
+        def capture(script, name, budget, into=captured):
+            into.append(script)
+            return DONE_ONLY
+
+        projection_certificate.absolutely_prime_by_projection(system, mode, capture)
+    assert len(scripts["first"]) == 1
+    assert [renamed(s, to_first) for s in scripts["second"]] == scripts["first"]
 
 
 @pytest.mark.requires_singular

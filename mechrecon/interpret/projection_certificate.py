@@ -50,7 +50,7 @@ def candidate_projections(generators, names, dimension: int) -> list[tuple[str, 
 
 def projection_script(system, mode, projections: Sequence[tuple[str, ...]]) -> str:
     """The script that tries `projections` in turn, until one certifies."""
-    names = list(system.variable_names)
+    names = list(system.ordered_names)
     orders = [
         [n for n in names if n not in projection] + list(projection) for projection in projections
     ]
@@ -64,8 +64,11 @@ def projection_script(system, mode, projections: Sequence[tuple[str, ...]]) -> s
     )
 
 
-def _certificate(projections: Sequence[tuple[str, ...]], output: str) -> Optional[str]:
-    """The description of the first try in `output` that certifies, or None."""
+def _certificate(
+    projections: Sequence[tuple[str, ...]], output: str, names: Sequence[str]
+) -> Optional[str]:
+    """The description of the first try in `output` that certifies, or None; its projection's
+    variables in the order of `names` (the joints')."""
     tries: list[dict[str, str]] = []
     for words, payload in records(output):
         if words and words[0] == "try":
@@ -80,23 +83,26 @@ def _certificate(projections: Sequence[tuple[str, ...]], output: str) -> Optiona
             and flags.get("irreducible") == "1"
             and flags.get("point")
         ):
+            shown = ", ".join(n for n in names if n in projection)
             return (
                 f"absolutely prime: birational onto an irreducible hypersurface in "
-                f"({', '.join(projection)}) with a smooth point over the field ({flags['point']})"
+                f"({shown}) with a smooth point over the field ({flags['point']})"
             )
     return None
 
 
 def absolutely_prime_by_projection(system, mode, run: Callable[..., str]) -> Optional[str]:
     """The certificate's one-line description when one of the candidate projections gives it, else
-    None (then the mode is decided another way). `run(script, name, budget)` runs a script."""
-    names = list(system.variable_names)
+    None (then the mode is decided another way). `run(script, name, budget)` runs a script.
+    The tries follow the ring's order (the canonical presentation's), not the joints' numbers, so
+    that every presentation of a linkage tries the same projections in the same order."""
+    names = list(system.ordered_names)
     projections = candidate_projections(mode.generators, names, mode.dimension)[:ATTEMPTS]
     try:
         output = run(projection_script(system, mode, projections), "absolute-projection", ATTEMPT)
     except EngineTimeout:
         return _one_by_one(system, mode, projections, run)
-    return _certificate(projections, output)
+    return _certificate(projections, output, system.variable_names)
 
 
 def _one_by_one(system, mode, projections, run: Callable[..., str]) -> Optional[str]:
@@ -112,7 +118,7 @@ def _one_by_one(system, mode, projections, run: Callable[..., str]) -> Optional[
             if timeouts == TIMEOUTS:
                 return None
             continue
-        certificate = _certificate([projection], output)
+        certificate = _certificate([projection], output, system.variable_names)
         if certificate is not None:
             return certificate
     return None
