@@ -124,4 +124,4 @@ def test_a_late_candidate_pauses_nothing_while_a_core_is_free(fake, monkeypatch)
     winner, _ = race(
         profile, _candidates(("first", "waitflag"), ("late", "look"), late=0.5), timeout=60
     )
-    assert winner.name == "late" and (folder / "state").read_text().strip() in "SR"
+    assert winner.name == "late" and (folder / "state").read_text().strip() in ("S", "R")

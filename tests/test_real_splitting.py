@@ -206,8 +206,9 @@ def test_the_tries_in_one_run_certify_as_each_alone():
         _fourbar_system(), mode, counted
     )
     assert together is not None and "(u1, u2)" in together
+    order = _fourbar_system().ordered_names
     assert len(runs) == 1 and runs[0] == len(
-        projection_certificate.candidate_projections(mode.generators, ["u1", "u2", "u3", "u4"], 1)
+        projection_certificate.candidate_projections(mode.generators, order, 1)
     )
 
     def slow_together(script, name, budget):

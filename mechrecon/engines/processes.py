@@ -126,8 +126,13 @@ def kill_group(proc: subprocess.Popen) -> None:
 
 def end_group(proc: subprocess.Popen) -> None:
     """SIGKILL the process group of `proc` without waiting: the thread that runs it reaps it."""
+    signal_group(proc, signal.SIGKILL)
+
+
+def signal_group(proc: subprocess.Popen, signum: int) -> None:
+    """Send `signum` to the process group of `proc`; nothing when it has ended already."""
     try:
-        os.killpg(proc.pid, signal.SIGKILL)
+        os.killpg(proc.pid, signum)
     except (ProcessLookupError, PermissionError):
         pass
 

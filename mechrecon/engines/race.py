@@ -12,9 +12,9 @@ them, and slow the fallback that the delay has shown to be needed.
 
 from __future__ import annotations
 
-import os
 import queue
 import signal
+import subprocess
 import threading
 import time
 from collections.abc import Sequence
@@ -23,15 +23,8 @@ from typing import Optional
 from mechrecon.engines import run
 from mechrecon.engines.base import Candidate, Profile, RunResult
 from mechrecon.engines.limits import cores
-from mechrecon.engines.processes import end_group
+from mechrecon.engines.processes import end_group, signal_group
 from mechrecon.errors import EngineError
-
-
-def _signal_group(proc, signum: int) -> None:
-    try:
-        os.killpg(proc.pid, signum)
-    except (ProcessLookupError, PermissionError):
-        pass
 
 
 class _Seats:
@@ -40,7 +33,7 @@ class _Seats:
 
     def __init__(self, cores: int):
         self.cores = cores
-        self.running: dict[int, object] = {}
+        self.running: dict[int, subprocess.Popen] = {}
         self.paused: list[int] = []
         self.lock = threading.Lock()
 
@@ -51,12 +44,10 @@ class _Seats:
     def make_room(self) -> None:
         """Pause running candidates until one core is free for a late one."""
         with self.lock:
-            while len(self.running) - len(self.paused) >= self.cores:
-                active = [i for i in self.running if i not in self.paused]
-                if not active:
-                    return
-                last = max(active)
-                _signal_group(self.running[last], signal.SIGSTOP)
+            active = sorted(i for i in self.running if i not in self.paused)
+            while active and len(active) >= self.cores:
+                last = active.pop()
+                signal_group(self.running[last], signal.SIGSTOP)
                 self.paused.append(last)
 
     def ended(self, index: int) -> None:
@@ -68,7 +59,7 @@ class _Seats:
             elif self.paused:
                 first = min(self.paused)
                 self.paused.remove(first)
-                _signal_group(self.running[first], signal.SIGCONT)
+                signal_group(self.running[first], signal.SIGCONT)
 
 
 def race(
