@@ -67,7 +67,10 @@ def _verdict(value: Optional[float], target: float, at_least: bool, cut: bool = 
     if (value >= target) if at_least else (value <= target):
         return "met"
     factor = target / value if at_least else value / target
-    return f"missed by {'more than ' if cut else ''}{factor:.2g}x"
+    more = "more than " if cut else ""
+    if f"{factor:.2g}" == "1":  # "missed by 1x" would read as met: say by how much, in percent
+        return f"missed by {more}{(factor - 1) * 100:.2g}%"
+    return f"missed by {more}{factor:.2g}x"
 
 
 def _validate_ratio(env: dict, runs: int) -> float:

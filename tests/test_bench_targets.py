@@ -31,6 +31,10 @@ def test_a_verdict_says_met_or_by_what_factor_the_target_is_missed(targets):
     assert targets._verdict(6.0, 1.2, at_least=False) == "missed by 5x"
     assert targets._verdict(10.0, 7, at_least=False, cut=True) == "missed by more than 1.4x"
     assert targets._verdict(None, 8, at_least=True) == "not measured"
+    # just past the target: the factor would round to "1x"
+    assert targets._verdict(1.23, 1.2, at_least=False) == "missed by 2.5%"
+    assert targets._verdict(1.504, 1.5, at_least=False) == "missed by 0.27%"
+    assert targets._verdict(7.9, 8, at_least=True) == "missed by 1.3%"
 
 
 def test_one_section_is_replaced_and_the_others_kept(targets):
