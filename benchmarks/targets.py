@@ -88,14 +88,24 @@ def _validate_ratio(env: dict, runs: int) -> float:
     return statistics.median(seconds["validate"]) / statistics.median(seconds["bare"])
 
 
-def _worst_presentation(path: Path, env: dict, cap: float, labels=None) -> Optional[float]:
-    """The slowest presentation ÷ the fastest, one run each; None when one was cut."""
+def _worst_presentation(
+    path: Path, env: dict, cap: float, runs: int, labels=None
+) -> Optional[float]:
+    """The slowest presentation ÷ the fastest, each the median of `runs` rounds (every presentation
+    once a round, so that a busy moment of the machine hits them all); None when a run was cut."""
     from run import presentation_times
 
-    times = [t for _, t in presentation_times(path, 1, env, cap, labels)]
-    if not times or None in times:
+    return _spread([dict(presentation_times(path, 1, env, cap, labels)) for _ in range(runs)])
+
+
+def _spread(rounds: list[dict]) -> Optional[float]:
+    """max ÷ min of the per-label medians over rounds ({label: seconds, None when cut}); None when
+    any run was cut or there is nothing."""
+    labels = list(rounds[0]) if rounds else []
+    if not labels or any(None in r.values() or set(r) != set(labels) for r in rounds):
         return None
-    return max(times) / min(times)
+    medians = [statistics.median(r[label] for r in rounds) for label in labels]
+    return max(medians) / min(medians)
 
 
 def targets_section(env: dict, runs: int = 3, preface: str = "") -> list[str]:
@@ -116,8 +126,8 @@ def targets_section(env: dict, runs: int = 3, preface: str = "") -> list[str]:
     generic_cap = GENERIC_CAP_UNITS * (unit or M2_CAP)
     generic = mechrecon_run(GENERIC_7R, 1, env, cap=generic_cap)[0][0]
     validate = _validate_ratio(env, 9)
-    seven_presentations = _worst_presentation(SEVEN_R, env, cap)
-    eight_presentations = _worst_presentation(EIGHT_R, env, cap, EIGHT_R_PRESENTATIONS)
+    seven_presentations = _worst_presentation(SEVEN_R, env, cap, runs)
+    eight_presentations = _worst_presentation(EIGHT_R, env, cap, runs, EIGHT_R_PRESENTATIONS)
 
     def lowest(found: dict) -> str:
         name = min(found, key=found.get)
@@ -188,13 +198,14 @@ def targets_section(env: dict, runs: int = 3, preface: str = "") -> list[str]:
             _verdict(generic_units or GENERIC_CAP_UNITS, 7, False, cut=generic_units is None),
         ),
         (
-            "7R, slowest of its 15 presentations ÷ fastest (one run each)",
+            f"7R, slowest of its 15 presentations ÷ fastest (medians of {runs} rounds)",
             f"{seven_presentations:.2f}" if seven_presentations else "—",
             "<= 1.2",
             _verdict(seven_presentations, 1.2, False),
         ),
         (
-            f"8R, slowest of {len(EIGHT_R_PRESENTATIONS)} presentations ÷ fastest (one run each)",
+            f"8R, slowest of {len(EIGHT_R_PRESENTATIONS)} presentations ÷ fastest "
+            f"(medians of {runs} rounds)",
             f"{eight_presentations:.2f}" if eight_presentations else "—",
             "<= 1.2",
             _verdict(eight_presentations, 1.2, False),

@@ -24,6 +24,14 @@ def targets():
     sys.path.remove(str(BENCHMARKS))
 
 
+def test_the_presentations_spread_compares_medians_over_rounds(targets):
+    rounds = [{"a": 1.0, "b": 3.0}, {"a": 5.0, "b": 2.0}, {"a": 1.2, "b": 2.2}]
+    assert targets._spread(rounds) == pytest.approx(2.2 / 1.2)  # one slow round of "a" is outvoted
+    assert targets._spread([{"a": 2.0, "b": 1.0}]) == 2.0
+    assert targets._spread([{"a": 1.0, "b": None}, {"a": 1.0, "b": 1.0}]) is None  # a cut run
+    assert targets._spread([]) is None
+
+
 def test_a_verdict_says_met_or_by_what_factor_the_target_is_missed(targets):
     assert targets._verdict(9.0, 8, at_least=True) == "met"
     assert targets._verdict(2.0, 8, at_least=True) == "missed by 4x"
