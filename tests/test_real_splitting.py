@@ -293,3 +293,38 @@ def test_a_linear_space_is_absolutely_prime_without_an_engine_run():
     )
     curved = SimpleNamespace(generators=("u1^2+u2^2-2", "u3-1", "u4+1"), dimension=1)
     assert not real_splitting._linear(_fourbar_system(), curved)
+
+
+class _FirstRun(Exception):
+    pass
+
+
+@replayed
+@pytest.mark.parametrize(
+    "name, firsts",
+    [
+        ("kong2017-7r", {"absolute-projection"}),
+        ("sarrus-6r-equal-limbs", {"absolute", "absolute-projection"}),
+        ("bennett-60-90", {None}),  # a smooth point with every u_j = +-1: no run
+    ],
+)
+def test_the_run_started_ahead_is_the_one_real_splitting_makes_first(name, firsts):
+    # the analysis starts first_run's script while other stages run, and real_split takes it up by
+    # its script and name: were they to differ, the run ahead would be wasted
+    analysis = analyze(load_mechanism(MECHANISMS / f"{name}.yaml"), QUICK)
+    seen = set()
+    for mode in analysis.modes:
+        calls = []
+
+        def run(script, name, budget=None, calls=calls):
+            calls.append((script, name, budget))
+            raise _FirstRun
+
+        try:
+            real_splitting.real_split(analysis.system, mode, run)
+        except _FirstRun:
+            pass
+        first = real_splitting.first_run(analysis.system, mode)
+        assert first == (calls[0] if calls else None)
+        seen.add(first and first[1])
+    assert seen == firsts

@@ -91,13 +91,26 @@ def _certificate(
     return None
 
 
+def _projections(system, mode) -> list[tuple[str, ...]]:
+    names = list(system.ordered_names)
+    return candidate_projections(mode.generators, names, mode.dimension)[:ATTEMPTS]
+
+
+def first_run(system, mode) -> tuple[str, str, float]:
+    """(script, name, budget) of the run absolutely_prime_by_projection makes first."""
+    return (
+        projection_script(system, mode, _projections(system, mode)),
+        "absolute-projection",
+        ATTEMPT,
+    )
+
+
 def absolutely_prime_by_projection(system, mode, run: Callable[..., str]) -> Optional[str]:
     """The certificate's one-line description when one of the candidate projections gives it, else
     None (then the mode is decided another way). `run(script, name, budget)` runs a script.
     The tries follow the ring's order (the canonical presentation's), not the joints' numbers, so
     that every presentation of a linkage tries the same projections in the same order."""
-    names = list(system.ordered_names)
-    projections = candidate_projections(mode.generators, names, mode.dimension)[:ATTEMPTS]
+    projections = _projections(system, mode)
     try:
         output = run(projection_script(system, mode, projections), "absolute-projection", ATTEMPT)
     except EngineTimeout:

@@ -37,6 +37,7 @@ from mechrecon.errors import EngineError, EngineTimeout
 from mechrecon.interpret.extension_splitting import absolute_extension_script, on_embedding
 from mechrecon.interpret.extension_splitting import parse as parse_extension
 from mechrecon.interpret.projection_certificate import absolutely_prime_by_projection
+from mechrecon.interpret.projection_certificate import first_run as first_projection_run
 from mechrecon.interpret.smooth_points import smooth_sign_point
 from mechrecon.numeric.evaluator import sympy_polynomial
 
@@ -116,6 +117,21 @@ def _rational_pose(system, mode, run: Callable[..., str]) -> bool:
     except EngineTimeout:
         return False
     return any(words[:1] == ["point"] for words, _ in records(output))
+
+
+def first_run(system, mode) -> Optional[tuple[str, str, Optional[float]]]:
+    """(script, name, budget or None for the default) of the engine run real_split makes first on
+    `mode`, or None when it decides without one: the analysis starts it while other stages run. The
+    same script with the same budget gives the same answer, taken up by real_split's `run`."""
+    if _linear(system, mode):
+        return None
+    if is_pose(system):
+        return rational_point_script(system, [mode]), "rational-point", None
+    if smooth_sign_point(mode, system):
+        return None
+    if _root_of_a_univariate(system, mode) is None:  # always None over an extension field
+        return first_projection_run(system, mode)
+    return absolute_script(system, [mode]), "absolute", None
 
 
 def real_split(system, mode, run: Callable[..., str]) -> RealSplit:

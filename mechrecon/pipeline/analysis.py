@@ -26,6 +26,7 @@ from mechrecon.errors import CircuitError, CircuitTimeout, EngineError, EngineTi
 from mechrecon.interpret.circuits import TORUS_ATTEMPT, circuits, curve_script
 from mechrecon.interpret.linkage_types import LinkageType, classify_modes
 from mechrecon.interpret.modes import Component, interpret
+from mechrecon.interpret.real_splitting import first_run as first_split_run
 from mechrecon.interpret.real_splitting import real_split
 from mechrecon.interpret.transitions import SharedSubmode, Transition, transitions_of
 from mechrecon.model.linkage import is_linkage, linkage_key
@@ -499,6 +500,18 @@ def _stages(used: _Engines, mechanism, options: Options, ahead: Ahead) -> Analys
                     True,
                 ),
             )
+    if options.real_splitting:
+        for mode in modes:
+            first = first_split_run(system, mode)
+            if first is not None:
+                split_script, name, budget = first
+                timeout = min(
+                    options.timeout, REAL_SPLITTING_BUDGET, budget or REAL_SPLITTING_BUDGET
+                )
+                ahead.start(
+                    (name, split_script),
+                    lambda s=split_script, n=name, t=timeout: run(n, s, t, True),
+                )
     if script is not None:
         _stage(options, "transitions")
         start = time.monotonic()
