@@ -505,9 +505,7 @@ def _stages(used: _Engines, mechanism, options: Options, ahead: Ahead) -> Analys
             first = first_split_run(system, mode)
             if first is not None:
                 split_script, name, budget = first
-                timeout = min(
-                    options.timeout, REAL_SPLITTING_BUDGET, budget or REAL_SPLITTING_BUDGET
-                )
+                timeout = _split_timeout(options, budget or REAL_SPLITTING_BUDGET)
                 ahead.start(
                     (name, split_script),
                     lambda s=split_script, n=name, t=timeout: run(n, s, t, True),
@@ -668,9 +666,15 @@ def _budgeted(run_cached, options: Options) -> Callable[..., str]:
     smaller budget)."""
 
     def run(script: str, name: str, budget: float = REAL_SPLITTING_BUDGET) -> str:
-        return run_cached(script, min(options.timeout, REAL_SPLITTING_BUDGET, budget), name)
+        return run_cached(script, _split_timeout(options, budget), name)
 
     return run
+
+
+def _split_timeout(options: Options, budget: float) -> float:
+    """The time limit of one real-splitting script: the same for a run started ahead, whose result
+    is taken up by its script and name only."""
+    return min(options.timeout, REAL_SPLITTING_BUDGET, budget)
 
 
 def _real_splits(analysis: Analysis, run_cached, options: Options):
